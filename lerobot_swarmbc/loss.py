@@ -1,0 +1,56 @@
+# Copyright 2026 The lerobot_swarmbc authors. Licensed under the Apache License, Version 2.0.
+"""Loss (2) of the paper, split into its two terms so that training can log them and weigh the second by tau."""
+
+from collections.abc import Sequence
+
+import torch
+from torch import Tensor
+
+
+def _reduce_entries(squared: Tensor, reduction: str) -> Tensor:
+    """Reduces a squared difference over its last (vector) axis: "sum" is ||x||^2, "mean" is mean(x^2)."""
+    return squared.sum(dim=-1) if reduction == "sum" else squared.mean(dim=-1)
+
+
+def pairwise_squared_distance_sum(h: Tensor, reduction: str = "sum") -> Tensor:
+    """`sum_{i<j} ||h_i - h_j||^2` over the members on axis 0 of h [N, B, m], per sample -> [B].
+
+    Uses the identity `sum_{i<j} ||h_i - h_j||^2 = N * sum_i ||h_i - mean_j h_j||^2`: one pass over the N members
+    instead of N(N-1)/2 pair differences, and, being centred, free of the cancellation of `N sum h^2 - (sum h)^2`.
+    """
+    centred = h - h.mean(dim=0, keepdim=True)
+    return h.shape[0] * _reduce_entries(centred.square(), reduction).sum(dim=0)
+
+
+def behavior_cloning_term(member_actions: Tensor, target: Tensor, reduction: str = "sum") -> Tensor:
+    """`sum_i ||pi_i(s) - a||^2` per sample: member_actions [N, B, A], target [B, A] -> [B]."""
+    return _reduce_entries((member_actions - target.unsqueeze(0)).square(), reduction).sum(dim=0)
+
+
+def swarm_term(hiddens: Sequence[Tensor], reduction: str = "sum") -> Tensor:
+    """`sum_k sum_{i<j} ||h_ik(s) - h_jk(s)||^2` per sample, over hidden activations h_k [N, B, m_k] -> [B]."""
+    return sum(pairwise_squared_distance_sum(h, reduction) for h in hiddens)
+
+
+def swarm_bc_loss(
+    member_actions: Tensor, hiddens: Sequence[Tensor], target: Tensor, tau: float, reduction: str = "sum"
+) -> tuple[Tensor, Tensor, Tensor]:
+    """Loss (2) per sample, with its two terms for logging.
+
+    Args:
+        member_actions: [N, B, A] every member's action pi_i(s).
+        hiddens: the hidden activations h_k, each [N, B, m_k].
+        target: [B, A] the demonstrated action a.
+        tau: weight of the swarm term; at 0 the term is still returned (for logs) but gets no gradient.
+        reduction: "sum" (||.||^2, the paper read literally) or "mean" (mean over vector entries, as nn.MSELoss).
+
+    Returns:
+        (loss, bc, swarm), each [B]: loss = bc + tau * swarm.
+    """
+    bc = behavior_cloning_term(member_actions, target, reduction)
+    if tau > 0:
+        swarm = swarm_term(hiddens, reduction)
+        return bc + tau * swarm, bc, swarm
+    with torch.no_grad():
+        swarm = swarm_term(hiddens, reduction)
+    return bc, bc, swarm
