@@ -6,7 +6,8 @@ LeRobot's plugin loader does that through the `lerobot_policy_swarmbc` distribut
 """
 
 from .configuration_swarmbc import SwarmBCConfig
+from .envs import MujocoEnvConfig
 from .modeling_swarmbc import SwarmBCPolicy
 from .processor_swarmbc import make_swarmbc_pre_post_processors
 
-__all__ = ["SwarmBCConfig", "SwarmBCPolicy", "make_swarmbc_pre_post_processors"]
+__all__ = ["MujocoEnvConfig", "SwarmBCConfig", "SwarmBCPolicy", "make_swarmbc_pre_post_processors"]
