@@ -55,10 +55,45 @@ class SwarmBCPolicy(PreTrainedPolicy):
 
     def _state_input(self, batch: dict[str, Tensor]) -> Tensor:
         """[B, D]: the state features side by side, flattened (a 1-D state arrives as [B] from the loader)."""
-        return torch.cat(
-            [batch[key].reshape(-1, dim) for key, dim in zip(self.state_keys, self.state_dims, strict=True)],
-            dim=-1,
-        )
+        parts = []
+        for key, dim in zip(self.state_keys, self.state_dims, strict=True):
+            value = batch[key]
+            if (value.shape[-1] if value.dim() > 1 else 1) != dim:
+                raise ValueError(
+                    f"'{key}' has {value.shape[-1]} values per sample but this SwarmBC policy was trained on {dim}. "
+                    "Evaluate it in the env (and env kwargs) its training data was recorded in."
+                )
+            parts.append(value.reshape(-1, dim))
+        return torch.cat(parts, dim=-1)
+
+    @classmethod
+    def _load_as_safetensor(cls, model, model_file: str, map_location: str, strict: bool):
+        """Refuses weights whose shapes differ from the model built from the config (LeRobot loads non-strictly,
+        and at evaluation the action size comes from the env), naming the mismatching feature."""
+        from safetensors import safe_open
+
+        expected = {name: tuple(p.shape) for name, p in model.state_dict().items()}
+        with safe_open(model_file, framework="pt") as weights:
+            saved = {name: tuple(weights.get_slice(name).get_shape()) for name in weights.keys()}
+        mismatched = sorted(name for name in saved.keys() & expected.keys() if saved[name] != expected[name])
+        if mismatched:
+            last = f"ensemble.layers.{len(model.ensemble.layers) - 1}.weight"
+            if last in mismatched:
+                problem = (
+                    f"its actions have {saved[last][-1]} dimensions but the env's have {expected[last][-1]}"
+                )
+            elif "ensemble.layers.0.weight" in mismatched:
+                problem = (
+                    f"it takes {saved['ensemble.layers.0.weight'][1]} state values but the features ask for "
+                    f"{expected['ensemble.layers.0.weight'][1]}"
+                )
+            else:
+                problem = f"the shapes of {mismatched} differ from its config"
+            raise ValueError(
+                f"The SwarmBC checkpoint {model_file} does not fit this setup: {problem}. Evaluate it in the env "
+                "(and env kwargs) its training data was recorded in."
+            )
+        return super()._load_as_safetensor(model, model_file, map_location, strict)
 
     def member_actions(self, batch: dict[str, Tensor]) -> Tensor:
         """Every member's action, [B, N, action_dim], in the normalised action space that `forward` sees."""
