@@ -135,25 +135,29 @@ def record(
         )
         seeds = [seed + i for i in range(episodes)]
         recorded = []
-        for episode_seed in tqdm(seeds, desc=f"Recording {spec.env_id} demos from {expert}"):
-            episode = run_episode(gym_env, policy, episode_seed)
-            n_steps = len(episode.rewards)
-            for t in range(n_steps):
-                last = t == n_steps - 1
-                dataset.add_frame(
-                    {
-                        "observation.state": episode.observations[t],
-                        "action": episode.actions[t],
-                        "next.reward": episode.rewards[t : t + 1],
-                        "next.done": np.array([last]),
-                        "next.terminated": np.array([last and episode.terminated]),
-                        "next.truncated": np.array([last and episode.truncated]),
-                        "task": spec.description,
-                    }
-                )
-            dataset.save_episode()
-            recorded.append(episode)
-        dataset.finalize()
+        try:
+            for episode_seed in tqdm(seeds, desc=f"Recording {spec.env_id} demos from {expert}"):
+                episode = run_episode(gym_env, policy, episode_seed)
+                n_steps = len(episode.rewards)
+                for t in range(n_steps):
+                    last = t == n_steps - 1
+                    dataset.add_frame(
+                        {
+                            "observation.state": episode.observations[t],
+                            "action": episode.actions[t],
+                            "next.reward": episode.rewards[t : t + 1],
+                            "next.done": np.array([last]),
+                            "next.terminated": np.array([last and episode.terminated]),
+                            "next.truncated": np.array([last and episode.truncated]),
+                            "task": spec.description,
+                        }
+                    )
+                dataset.save_episode()
+                recorded.append(episode)
+        finally:
+            # Also on failure: LeRobot's writers flush on garbage collection, which would re-create the staging
+            # folder after it is removed.
+            dataset.finalize()
 
         info = RecordingInfo(
             env_id=spec.env_id,
