@@ -42,6 +42,10 @@ class SwarmBCConfig(PreTrainedConfig):
         optimizer_lr: Learning rate of the training preset.
         optimizer_weight_decay: Weight decay of the training preset (decoupled for "adamw").
         optimizer_grad_clip_norm: Gradient-norm clipping applied by `lerobot-train`.
+        cpu_threads: torch intra-op threads when the policy runs on the CPU (set when the policy is built; None
+            leaves torch's default). SwarmBC's matmuls are too small to gain from several threads, and on a
+            machine with few cores extra threads fight the data-loader workers and other processes: measured on 2
+            cores, a step took 9 ms on 1 thread and up to 340 ms on 2 while another process ran.
     """
 
     # Input / output structure.
@@ -70,6 +74,9 @@ class SwarmBCConfig(PreTrainedConfig):
     optimizer_weight_decay: float = 0.0
     optimizer_grad_clip_norm: float = 10.0
 
+    # Runtime.
+    cpu_threads: int | None = 1
+
     def __post_init__(self):
         super().__post_init__()
         self.hidden_dims = tuple(self.hidden_dims)
@@ -89,6 +96,8 @@ class SwarmBCConfig(PreTrainedConfig):
             raise ValueError(f"`loss_reduction` must be one of {LOSS_REDUCTIONS}. Got {self.loss_reduction!r}.")
         if self.activation not in ACTIVATIONS:
             raise ValueError(f"`activation` must be one of {ACTIVATIONS}. Got {self.activation!r}.")
+        if self.cpu_threads is not None and self.cpu_threads < 1:
+            raise ValueError(f"`cpu_threads` must be at least 1, or None for torch's default. Got {self.cpu_threads}.")
         if self.optimizer_type not in OPTIMIZERS:
             raise ValueError(f"`optimizer_type` must be one of {OPTIMIZERS}. Got {self.optimizer_type!r}.")
 

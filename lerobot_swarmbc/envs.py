@@ -35,6 +35,7 @@ class StateObservationWrapper(gym.Wrapper):
 
     def __init__(self, env: gym.Env, task_description: str):
         super().__init__(env)
+        self.rendering = env.render_mode == "rgb_array"
         self.observation_space = gym.spaces.Dict(
             {STATE_KEY: gym.spaces.Box(-np.inf, np.inf, env.observation_space.shape, np.float32)}
         )
@@ -49,6 +50,13 @@ class StateObservationWrapper(gym.Wrapper):
         info["is_success"] = False
         return {STATE_KEY: observation.astype(np.float32)}, reward, terminated, truncated, info
 
+    def render(self):
+        """The MuJoCo frame, or with rendering off (`--env.render=false`) a black placeholder: lerobot-eval always
+        writes videos of its first episodes, and rendering costs more than simulating these tasks."""
+        if self.rendering:
+            return self.env.render()
+        return np.zeros((16, 16, 3), dtype=np.uint8)
+
 
 @EnvConfig.register_subclass("mujoco")
 @dataclass
@@ -62,7 +70,8 @@ class MujocoEnvConfig(EnvConfig):
         episode_length: horizon; default the dataset's, else the env's own (1000 for these tasks).
         env_kwargs: extra `gymnasium.make` kwargs on top of the dataset's or the task's defaults.
         fps: set from the env's control rate (1/dt); used for videos.
-        render: render rgb frames (needed for lerobot-eval's videos; MUJOCO_GL=egl headless).
+        render: render the videos lerobot-eval writes (headless with MUJOCO_GL=egl, the default here without a
+            display); false makes them black placeholders and evaluation several times faster.
     """
 
     task: str | None = "Hopper-v5"

@@ -18,17 +18,30 @@ def _variant(config) -> str:
     return f"N = {config.n_members}, tau = {config.tau}"
 
 
+def training_summary(train_config: dict) -> dict:
+    """The card's training table from a train config as saved in `train_config.json` (or `asdict` of one)."""
+    optimizer = train_config.get("optimizer") or {}
+    return {
+        "steps": train_config.get("steps"),
+        "batch_size": train_config.get("batch_size"),
+        "seed": train_config.get("seed"),
+        "optimizer": optimizer.get("type"),
+        "lr": optimizer.get("lr"),
+        "lerobot_version": lerobot_version,
+    }
+
+
 def make_model_card(
     config,
     dataset_repo_id: str | None,
     license: str | None = None,
     tags: list[str] | None = None,
-    train_cfg=None,
+    training: dict | None = None,
     dataset_meta=None,
     evaluation: dict | None = None,
 ) -> ModelCard:
-    """Builds the card from the policy config, the train config and dataset metadata when known, and the summary
-    written by `swarmbc-eval` (`evaluation`), which replaces the "no evaluation results" line."""
+    """Builds the card from the policy config, a `training_summary`, the dataset metadata when known, and the
+    summary written by `swarmbc-eval` (`evaluation`), which replaces the "no evaluation results" line."""
     recording = None
     dataset = None
     if dataset_meta is not None:
@@ -39,17 +52,6 @@ def make_model_card(
             "fps": dataset_meta.fps,
         }
         recording = RecordingInfo.load(Path(dataset_meta.root))
-    training = None
-    if train_cfg is not None:
-        optimizer = getattr(train_cfg, "optimizer", None)
-        training = {
-            "steps": train_cfg.steps,
-            "batch_size": train_cfg.batch_size,
-            "seed": train_cfg.seed,
-            "optimizer": getattr(optimizer, "type", None),
-            "lr": getattr(optimizer, "lr", None),
-            "lerobot_version": lerobot_version,
-        }
     env_task = (evaluation or {}).get("task") or (recording.env_id if recording else "<task, e.g. Hopper-v5>")
     card_data = ModelCardData(
         license=license or "apache-2.0",

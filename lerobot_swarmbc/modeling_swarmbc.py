@@ -19,7 +19,7 @@ from .configuration_swarmbc import SwarmBCConfig
 from .ensemble import EnsembleMLP
 from .loss import swarm_bc_loss
 from .metrics import mean_action_difference
-from .model_card import make_model_card
+from .model_card import make_model_card, training_summary
 
 
 class SwarmBCPolicy(PreTrainedPolicy):
@@ -33,6 +33,8 @@ class SwarmBCPolicy(PreTrainedPolicy):
         super().__init__(config)
         config.validate_features()
         self.config = config
+        if config.cpu_threads is not None and str(config.device).startswith("cpu"):
+            torch.set_num_threads(config.cpu_threads)
         self.state_keys = [key for key in (OBS_STATE, OBS_ENV_STATE) if key in config.input_features]
         self.state_dims = [math.prod(config.input_features[key].shape) for key in self.state_keys]
         self.action_dim = math.prod(config.action_feature.shape)
@@ -137,4 +139,17 @@ class SwarmBCPolicy(PreTrainedPolicy):
 
     def generate_model_card(self, dataset_repo_id, model_type, license, tags, cfg=None, dataset_meta=None):
         """A card that says what SwarmBC is and how this ensemble was trained (used by `lerobot-train`'s push)."""
-        return make_model_card(self.config, dataset_repo_id, license, tags, train_cfg=cfg, dataset_meta=dataset_meta)
+        training = None
+        if cfg is not None:
+            optimizer = getattr(cfg, "optimizer", None)
+            training = training_summary(
+                {
+                    "steps": cfg.steps,
+                    "batch_size": cfg.batch_size,
+                    "seed": cfg.seed,
+                    "optimizer": {"type": getattr(optimizer, "type", None), "lr": getattr(optimizer, "lr", None)},
+                }
+            )
+        return make_model_card(
+            self.config, dataset_repo_id, license, tags, training=training, dataset_meta=dataset_meta
+        )

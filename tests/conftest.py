@@ -96,3 +96,12 @@ def hopper_checkpoint(tmp_path_factory, hopper_dataset) -> Path:
              "--num_workers=0", "--save_freq=30", "--log_freq=10", "--wandb.enable=false", f"--output_dir={out}"],
             cwd=out.parent)
     return out / "checkpoints" / "last" / "pretrained_model"
+
+
+@pytest.fixture(scope="session")
+def swarmbc_eval(tmp_path_factory, hopper_checkpoint):
+    out = tmp_path_factory.mktemp("eval") / "swarmbc"
+    proc = run_cli([cli("swarmbc-eval"), f"--policy.path={hopper_checkpoint}", "--env.task=Hopper-v5", "--env.type=mujoco", "--eval.n_episodes=2", "--eval.batch_size=2",
+                    "--eval.use_async_envs=false", "--policy.device=cpu", "--seed=100",
+                    f"--output_dir={out}"], cwd=out.parent)
+    return out, proc

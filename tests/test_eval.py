@@ -17,14 +17,6 @@ EVAL_FLAGS = ["--env.type=mujoco", "--eval.n_episodes=2", "--eval.batch_size=2",
               "--policy.device=cpu", "--seed=100"]
 
 
-@pytest.fixture(scope="module")
-def swarmbc_eval(tmp_path_factory, hopper_checkpoint):
-    out = tmp_path_factory.mktemp("eval") / "swarmbc"
-    proc = run_cli([cli("swarmbc-eval"), f"--policy.path={hopper_checkpoint}", "--env.task=Hopper-v5", *EVAL_FLAGS,
-                    f"--output_dir={out}"], cwd=out.parent)
-    return out, proc
-
-
 def test_lerobot_eval_runs_the_plugin_env_headless(tmp_path, hopper_checkpoint, hopper_dataset, swarmbc_eval):
     out = tmp_path / "lerobot"
     run_cli([cli("lerobot-eval"), f"--policy.path={hopper_checkpoint}", "--env.task=Hopper-v5",

@@ -1,0 +1,34 @@
+# SwarmBC with the paper's defaults (N = 4, tau = 0.25) on HalfCheetah-v5 demos recorded by swarmbc-record:
+#   swarmbc-record --env HalfCheetah --episodes 8 --root data/halfcheetah-8ep
+#   lerobot-train --config_path=configs/swarmbc_halfcheetah.yaml --dataset.root=data/halfcheetah-8ep
+# Any field can be overridden on the command line, e.g. --policy.tau=0 (Ensemble BC) or --policy.n_members=1 (BC).
+dataset:
+  repo_id: local/swarmbc-halfcheetah-v5-8ep
+policy:
+  type: swarmbc
+  n_members: 4
+  tau: 0.25
+  loss_reduction: sum
+  hidden_dims: [256, 256]
+  activation: relu
+  optimizer_type: adam
+  optimizer_lr: 0.001
+  device: cpu
+  push_to_hub: false
+env:
+  type: mujoco
+  task: HalfCheetah-v5
+  render: false
+steps: 20000
+batch_size: 256
+num_workers: 0
+env_eval_freq: 5000
+eval:
+  n_episodes: 5
+  batch_size: 5
+  use_async_envs: false
+save_freq: 5000
+log_freq: 500
+seed: 1000
+wandb:
+  enable: false
