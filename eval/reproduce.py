@@ -48,10 +48,15 @@ class Run:
 
     @property
     def key(self) -> str:
-        return json.dumps(asdict(self), sort_keys=True)
+        """What makes two runs the same training run, whatever figure they are planned for."""
+        return json.dumps(
+            [self.env_id, self.n_demo_episodes, self.n_members, self.tau, self.loss_reduction, self.seed]
+        )
 
 
 def plan(args) -> list[Run]:
+    """Every run once, seed by seed (so that an interrupted sweep has all settings for its first seeds); ablation
+    settings that the main grid already holds (tau = 0 / 0.25 at N = 4) are not run twice."""
     runs = []
     for env_id in args.envs:
         for n in args.episodes:
@@ -67,7 +72,10 @@ def plan(args) -> list[Run]:
                 runs.append(
                     Run("ablation", ABLATION_ENV, args.ablation_episodes, f"N={n_members}", n_members, 0.25, "sum", seed)
                 )
-    return runs
+    unique = {}
+    for run in runs:
+        unique.setdefault(run.key, run)
+    return sorted(unique.values(), key=lambda run: run.seed)
 
 
 def dataset_root(cache: Path, env_id: str, n_episodes: int, args) -> Path:

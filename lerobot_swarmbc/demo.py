@@ -4,7 +4,7 @@
 1. `swarmbc-record`: Hopper-v5 demos from the default SB3 expert (`sb3/tqc-Hopper-v3`, found in
    `$SWARMBC_EXPERTS_DIR` or on the Hub);
 2. `lerobot-train --policy.type=swarmbc` on them;
-3. `lerobot-eval` in MuJoCo (returns, videos), then `swarmbc-eval` (the same loop, plus the normalised return and
+3. `lerobot-eval` in MuJoCo (returns; videos with `--videos`, since software rendering costs ~0.1 s a frame), then `swarmbc-eval` (the same loop, plus the normalised return and
    the members' mean action difference);
 4. a table of the results.
 
@@ -39,13 +39,14 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--experts-dir", default=os.environ.get("SWARMBC_EXPERTS_DIR"))
     parser.add_argument("--full", action="store_true", help="paper-sized: 8 episodes, 20000 steps, 20 eval episodes")
     parser.add_argument("--episodes", type=int, help="expert episodes to record (default 4, --full 8)")
-    parser.add_argument("--steps", type=int, help="training steps (default 3000, --full 20000)")
+    parser.add_argument("--steps", type=int, help="training steps (default 2000, --full 20000)")
     parser.add_argument("--eval-episodes", type=int, help="evaluation episodes (default 4, --full 20)")
+    parser.add_argument("--videos", action="store_true", help="render lerobot-eval's videos (slow without a GPU)")
     parser.add_argument("--tau", type=float, default=0.25)
     parser.add_argument("--n-members", type=int, default=4)
     args = parser.parse_args(argv)
     episodes = args.episodes or (8 if args.full else 4)
-    steps = args.steps or (20000 if args.full else 3000)
+    steps = args.steps or (20000 if args.full else 2000)
     eval_episodes = args.eval_episodes or (20 if args.full else 4)
     out = args.output_dir.resolve()
     dataset, train, lerobot_eval, swarmbc_eval = (out / name for name in ("dataset", "train", "eval", "swarmbc_eval"))
@@ -63,7 +64,9 @@ def main(argv: list[str] | None = None) -> int:
         "lerobot-train", "--policy.type=swarmbc", "--policy.push_to_hub=false", "--policy.device=cpu",
         f"--policy.n_members={args.n_members}", f"--policy.tau={args.tau}",
         "--dataset.repo_id=local/swarmbc-demo", f"--dataset.root={dataset}", f"--steps={steps}", "--batch_size=256",
-        "--num_workers=0", f"--save_freq={steps}", "--log_freq=500", "--wandb.enable=false", f"--output_dir={train}",
+        # State frames are cheap to load but LeRobot's per-frame access is not: 2 forked workers beat 0 and the
+        # default 4 spawned ones on 2 cores.
+        "--num_workers=2", "--dataloader_multiprocessing_context=fork", f"--save_freq={steps}", "--log_freq=500", "--wandb.enable=false", f"--output_dir={train}",
     ])
     checkpoint = train / "checkpoints" / "last" / "pretrained_model"
     eval_flags = [
@@ -71,7 +74,10 @@ def main(argv: list[str] | None = None) -> int:
         f"--eval.n_episodes={eval_episodes}", f"--eval.batch_size={min(eval_episodes, 4)}",
         "--eval.use_async_envs=false", "--policy.device=cpu",
     ]
-    _run("Evaluate with lerobot-eval (videos in eval/videos)", ["lerobot-eval", *eval_flags, f"--output_dir={lerobot_eval}"])
+    _run("Evaluate with lerobot-eval", [
+        "lerobot-eval", *eval_flags, f"--env.render={str(args.videos or args.full).lower()}",
+        f"--output_dir={lerobot_eval}",
+    ])
     _run("Evaluate with swarmbc-eval (the same loop, plus the paper's metrics)", [
         "swarmbc-eval", *eval_flags, "--env.render=false", f"--output_dir={swarmbc_eval}",
     ])
