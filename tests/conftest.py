@@ -27,6 +27,23 @@ def run_cli(args: list[str], cwd: Path, timeout: int = 600, expect_ok: bool = Tr
     return proc
 
 
+@pytest.fixture
+def fake_hub(monkeypatch):
+    """huggingface_hub talking to `FakeHub` instead of the network (offline mode lifted for it alone)."""
+    import httpx
+    import huggingface_hub
+    from huggingface_hub.utils import _http
+
+    from fake_hub import FakeHub
+
+    hub = FakeHub()
+    monkeypatch.setattr(huggingface_hub.constants, "HF_HUB_OFFLINE", False)
+    monkeypatch.setenv("HF_TOKEN", "hf_fake_token_for_tests")
+    huggingface_hub.set_client_factory(lambda: httpx.Client(transport=httpx.MockTransport(hub)))
+    yield hub
+    huggingface_hub.set_client_factory(_http.default_client_factory)
+
+
 @pytest.fixture(scope="session")
 def experts_dir() -> Path:
     """The RL-Zoo experts folder: $SWARMBC_EXPERTS_DIR, else ../shared/experts beside the repo."""

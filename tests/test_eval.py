@@ -3,6 +3,7 @@
 
 import itertools
 import json
+import re
 
 import numpy as np
 import pytest
@@ -115,3 +116,19 @@ def test_policy_env_dimension_mismatch_is_a_clear_error(tmp_path, hopper_checkpo
                     *EVAL_FLAGS, f"--output_dir={tmp_path / 'out2'}"], cwd=tmp_path, expect_ok=False)
     assert proc.returncode != 0
     assert "its actions have 3 dimensions but the env's have 6" in proc.stdout + proc.stderr
+
+
+def test_lerobot_train_evaluates_in_the_plugin_env_while_training(tmp_path, hopper_dataset):
+    out = tmp_path / "train"
+    proc = run_cli([cli("lerobot-train"), "--policy.type=swarmbc", "--policy.push_to_hub=false",
+                    "--policy.device=cpu", "--dataset.repo_id=local/hopper", f"--dataset.root={hopper_dataset}",
+                    "--env.type=mujoco", "--env.task=Hopper-v5", f"--env.dataset_root={hopper_dataset}",
+                    "--env.render=false", "--env_eval_freq=10", "--eval.n_episodes=1", "--eval.batch_size=1",
+                    "--steps=10", "--batch_size=16", "--num_workers=0", "--save_freq=10", "--log_freq=5",
+                    "--wandb.enable=false", f"--output_dir={out}"], cwd=tmp_path)
+    logs = proc.stdout + proc.stderr
+    assert "Eval policy at step 10" in logs
+    overall = re.search(r"Suite overall aggregated: (\{.*\})", logs)
+    assert overall, logs[-3000:]
+    assert "'n_episodes': 1" in overall.group(1) and "'pc_success': 0.0" in overall.group(1)
+    assert re.search(r"'avg_sum_reward': [-0-9.]+", overall.group(1))

@@ -1,62 +1,9 @@
 # Copyright 2026 The lerobot_swarmbc authors. Licensed under the Apache License, Version 2.0.
 """Pushing to the Hub with the real huggingface_hub client; only its HTTP transport is replaced by a fake Hub."""
 
-import base64
 import json
 
-import httpx
-import huggingface_hub
-import pytest
-from huggingface_hub.utils import _http
-
 from lerobot_swarmbc.push import main as swarmbc_push
-
-
-class FakeHub:
-    """Answers the endpoints `create_repo` and `upload_folder` use and keeps what a commit uploads."""
-
-    def __init__(self):
-        self.requests: list[tuple[str, str]] = []
-        self.files: dict[str, dict[str, bytes]] = {}
-        self.commit_messages: list[str] = []
-        self.validated_cards: list[str] = []
-
-    def __call__(self, request: httpx.Request) -> httpx.Response:
-        path = request.url.path
-        self.requests.append((request.method, path))
-        if path == "/api/repos/create":
-            body = json.loads(request.content)
-            name = f"{body.get('organization') or 'user'}/{body['name']}" if "/" not in body["name"] else body["name"]
-            return httpx.Response(200, json={"url": f"https://huggingface.co/{name}", "name": name})
-        if path == "/api/validate-yaml":  # the client checks a README's metadata before committing it
-            self.validated_cards.append(json.loads(request.content)["content"])
-            return httpx.Response(200, json={"errors": [], "warnings": []})
-        if "/preupload/" in path:
-            files = json.loads(request.content)["files"]
-            return httpx.Response(200, json={"files": [
-                {"path": f["path"], "uploadMode": "regular", "shouldIgnore": False} for f in files]})
-        if "/commit/" in path:
-            repo = path.split("/api/models/")[1].split("/commit/")[0]
-            uploaded = self.files.setdefault(repo, {})
-            for line in request.content.decode().splitlines():
-                item = json.loads(line)
-                if item["key"] == "header":
-                    self.commit_messages.append(item["value"]["summary"])
-                elif item["key"] == "file":
-                    uploaded[item["value"]["path"]] = base64.b64decode(item["value"]["content"])
-            return httpx.Response(200, json={"success": True, "commitOid": "0" * 40,
-                                             "commitUrl": f"https://huggingface.co/{repo}/commit/{'0' * 40}"})
-        return httpx.Response(404, json={"error": f"fake hub: no {request.method} {path}"})
-
-
-@pytest.fixture
-def fake_hub(monkeypatch):
-    hub = FakeHub()
-    monkeypatch.setattr(huggingface_hub.constants, "HF_HUB_OFFLINE", False)
-    monkeypatch.setenv("HF_TOKEN", "hf_fake_token_for_tests")
-    huggingface_hub.set_client_factory(lambda: httpx.Client(transport=httpx.MockTransport(hub)))
-    yield hub
-    huggingface_hub.set_client_factory(_http.default_client_factory)
 
 
 def test_swarmbc_push_uploads_checkpoint_card_and_evaluation(fake_hub, hopper_checkpoint, swarmbc_eval):

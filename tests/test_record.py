@@ -180,3 +180,14 @@ def test_interrupted_recording_leaves_nothing_behind(tmp_path, experts_dir, monk
     with pytest.raises(KeyboardInterrupt):
         record("Hopper", tmp_path / "ds", episodes=3, experts_dir=experts_dir, max_episode_steps=10)
     assert list(tmp_path.iterdir()) == []
+
+
+def test_push_to_hub_uploads_the_dataset_with_its_card(tmp_path, experts_dir, fake_hub):
+    record("Hopper", tmp_path / "ds", repo_id="carol/hopper-demos", episodes=1, experts_dir=experts_dir,
+           max_episode_steps=10, reference_episodes=1, push_to_hub=True)
+    files = fake_hub.files["carol/hopper-demos"]
+    assert "meta/info.json" in files and "meta/swarmbc.json" in files
+    assert any(name.startswith("data/") and name.endswith(".parquet") for name in files)
+    card = files["README.md"].decode()
+    assert "Hopper-v5" in card and "sb3/tqc-Hopper-v3" in card and "Reference returns" in card
+    assert "- swarmbc" in card and "- LeRobot" in card
