@@ -92,3 +92,30 @@ def test_lerobot_train_refuses_datasets_it_cannot_learn_from(tmp_path, dataset_k
     assert proc.returncode != 0
     assert message in proc.stdout + proc.stderr
     assert not (tmp_path / "out" / "checkpoints").exists()
+
+
+def test_a_built_wheel_ships_a_discoverable_plugin(tmp_path):
+    """The regular (non-editable) install: the wheel's files alone register the policy and carry the card template."""
+    import zipfile
+
+    from conftest import REPO
+
+    subprocess.run([sys.executable, "-m", "pip", "wheel", "--no-deps", "--no-build-isolation", "-q", "-w",
+                    str(tmp_path / "dist"), str(REPO)], check=True, capture_output=True)
+    wheel = next((tmp_path / "dist").glob("lerobot_policy_swarmbc-*.whl"))
+    site = tmp_path / "site"
+    zipfile.ZipFile(wheel).extractall(site)
+    code = (
+        "import lerobot_swarmbc, importlib.resources as r\n"
+        "from lerobot.configs.policies import PreTrainedConfig\n"
+        "from lerobot.utils.import_utils import register_third_party_plugins\n"
+        "register_third_party_plugins()\n"
+        "print(lerobot_swarmbc.__file__)\n"
+        "print('swarmbc' in PreTrainedConfig.get_known_choices())\n"
+        "print(r.files('lerobot_swarmbc').joinpath('templates/swarmbc_modelcard.md').is_file())\n"
+    )
+    env = {**__import__("os").environ, "PYTHONPATH": str(site)}
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True, env=env,
+                         cwd=tmp_path).stdout.split()
+    assert out[0].startswith(str(site))
+    assert out[1:] == ["True", "True"]
