@@ -202,10 +202,14 @@ def bench_select_action(repeats, warmup) -> dict:
             post(policy.select_action(pre(observation)))
 
     x = torch.randn(1, 11)
+    (w0, w1, w2), (b0, b1, b2) = ([layer.weight.detach() for layer in policy.ensemble.layers],
+                                  [layer.bias.detach() for layer in policy.ensemble.layers])
 
-    def bare():
+    def bare():  # the same arithmetic on raw tensors: the floor
         with torch.inference_mode():
-            policy.ensemble(x)[0].mean(0)
+            h = torch.relu(torch.matmul(x, w0) + b0)
+            h = torch.relu(torch.baddbmm(b1, h, w1))
+            torch.baddbmm(b2, h, w2).mean(0)
 
     t_full, t_bare = timed(with_processors, repeats, warmup), timed(bare, repeats, warmup)
     return {"us": {"select_action_with_processors": t_full * 1e6, "bare_ensemble_forward": t_bare * 1e6},

@@ -55,7 +55,10 @@ class EnsembleMLP(nn.Module):
         """x [B, in] -> (outputs [N, B, out], hidden activations h_k [N, B, hidden_dims[k]] after the activation)."""
         hiddens = []
         h = x
-        for layer in self.layers[:-1]:
-            h = self.activation(layer(h))
+        last = len(self.layers) - 1
+        for k, layer in enumerate(self.layers):  # (slicing a ModuleList builds a new module on every call)
+            h = layer(h)
+            if k == last:
+                return h, hiddens
+            h = self.activation(h)
             hiddens.append(h)
-        return self.layers[-1](h), hiddens

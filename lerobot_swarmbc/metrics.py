@@ -14,9 +14,11 @@ def mean_action_difference(actions: Tensor) -> Tensor:
     Returns:
         [...]: the mean action difference per leading index; 0 when N = 1 (there is no pair to disagree).
     """
-    n_members = actions.shape[-2]
+    *leading, n_members, action_dim = actions.shape
     if n_members < 2:
-        return actions.new_zeros(actions.shape[:-2])
-    rows, cols = torch.triu_indices(n_members, n_members, offset=1, device=actions.device)
-    pair_distances = torch.linalg.vector_norm(actions[..., rows, :] - actions[..., cols, :], dim=-1)
-    return pair_distances.mean(dim=-1)
+        return actions.new_zeros(leading)
+    flat = actions.reshape(-1, n_members, action_dim)
+    # Every ordered pair i != j once each way, so the sum is twice the sum over i < j; the exact (not matmul)
+    # distance keeps identical members at exactly 0.
+    distances = torch.cdist(flat, flat, compute_mode="donot_use_mm_for_euclid_dist")
+    return (distances.sum(dim=(-2, -1)) / (n_members * (n_members - 1))).reshape(leading)

@@ -45,7 +45,7 @@ class SwarmBCPolicy(PreTrainedPolicy):
             out_dim=self.action_dim,
             activation=config.activation,
         )
-        self.last_action_difference: Tensor | None = None
+        self._last_member_actions: Tensor | None = None
         self.reset()
 
     def get_optim_params(self) -> dict:
@@ -53,7 +53,15 @@ class SwarmBCPolicy(PreTrainedPolicy):
 
     def reset(self):
         """Should be called on `env.reset()`. SwarmBC is a Markov policy and keeps no state between steps."""
-        self.last_action_difference = None
+        self._last_member_actions = None
+
+    @property
+    def last_action_difference(self) -> Tensor | None:
+        """Per-sample mean action difference (Definition 3.1, normalised action space) of the last
+        `select_action` / `predict_action_chunk` call, [B]; computed when read, so acting does not pay for it."""
+        if self._last_member_actions is None:
+            return None
+        return mean_action_difference(self._last_member_actions)
 
     def _state_input(self, batch: dict[str, Tensor]) -> Tensor:
         """[B, D]: the state features side by side, flattened (a 1-D state arrives as [B] from the loader)."""
@@ -66,7 +74,7 @@ class SwarmBCPolicy(PreTrainedPolicy):
                     "Evaluate it in the env (and env kwargs) its training data was recorded in."
                 )
             parts.append(value.reshape(-1, dim))
-        return torch.cat(parts, dim=-1)
+        return parts[0] if len(parts) == 1 else torch.cat(parts, dim=-1)
 
     @classmethod
     def _load_as_safetensor(cls, model, model_file: str, map_location: str, strict: bool):
@@ -104,12 +112,13 @@ class SwarmBCPolicy(PreTrainedPolicy):
 
     @torch.no_grad()
     def predict_action_chunk(self, batch: dict[str, Tensor], **kwargs) -> Tensor:
-        """The ensemble action (3), [B, 1, action_dim]. Keeps the per-sample mean action difference of the members
-        (Definition 3.1, normalised action space) in `last_action_difference` [B] as a disagreement signal."""
-        self.eval()
+        """The ensemble action (3), [B, 1, action_dim]. The members' disagreement on this batch is available as
+        `last_action_difference` afterwards."""
+        if self.training:  # a no-op traversal of every submodule otherwise, on the per-step path
+            self.eval()
         actions = self.member_actions(batch)
-        self.last_action_difference = mean_action_difference(actions)
-        return actions.mean(dim=1).unsqueeze(1)
+        self._last_member_actions = actions
+        return actions.mean(dim=1, keepdim=True)
 
     @torch.no_grad()
     def select_action(self, batch: dict[str, Tensor], **kwargs) -> Tensor:
