@@ -119,3 +119,30 @@ def test_a_built_wheel_ships_a_discoverable_plugin(tmp_path):
                          cwd=tmp_path).stdout.split()
     assert out[0].startswith(str(site))
     assert out[1:] == ["True", "True"]
+
+
+@pytest.mark.parametrize("env", ["hopper", "walker2d", "halfcheetah", "ant"])
+def test_shipped_configs_parse_with_the_papers_defaults(env):
+    import draccus
+    from lerobot.configs.train import TrainPipelineConfig
+
+    import lerobot_swarmbc  # noqa: F401  (registers the swarmbc and mujoco types, as the CLIs' plugin loader does)
+    from conftest import REPO
+
+    cfg = draccus.parse(TrainPipelineConfig, config_path=REPO / "configs" / f"swarmbc_{env}.yaml",
+                        args=["--dataset.root=/nonexistent"])
+    assert cfg.policy.type == "swarmbc"
+    assert (cfg.policy.n_members, cfg.policy.tau, cfg.policy.hidden_dims) == (4, 0.25, (256, 256))
+    assert cfg.env.type == "mujoco" and cfg.env.task.lower().startswith(env)
+    assert cfg.batch_size == 256 and cfg.policy.push_to_hub is False
+
+
+def test_lerobot_train_runs_from_a_shipped_config(tmp_path, hopper_dataset):
+    from conftest import REPO
+
+    out = tmp_path / "run"
+    run_cli([cli("lerobot-train"), f"--config_path={REPO / 'configs' / 'swarmbc_hopper.yaml'}",
+             "--dataset.repo_id=local/hopper", f"--dataset.root={hopper_dataset}",
+             f"--env.dataset_root={hopper_dataset}", "--steps=4", "--batch_size=16", "--env_eval_freq=4",
+             "--eval.n_episodes=1", "--eval.batch_size=1", "--save_freq=4", f"--output_dir={out}"], cwd=tmp_path)
+    assert (out / "checkpoints" / "000004" / "pretrained_model" / "model.safetensors").is_file()
