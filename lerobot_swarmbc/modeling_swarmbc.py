@@ -45,7 +45,6 @@ class SwarmBCPolicy(PreTrainedPolicy):
             out_dim=self.action_dim,
             activation=config.activation,
         )
-        self._last_member_actions: Tensor | None = None
         self.reset()
 
     def get_optim_params(self) -> dict:
@@ -53,7 +52,7 @@ class SwarmBCPolicy(PreTrainedPolicy):
 
     def reset(self):
         """Should be called on `env.reset()`. SwarmBC is a Markov policy and keeps no state between steps."""
-        self._last_member_actions = None
+        self._last_member_actions: Tensor | None = None
 
     @property
     def last_action_difference(self) -> Tensor | None:
@@ -68,9 +67,10 @@ class SwarmBCPolicy(PreTrainedPolicy):
         parts = []
         for key, dim in zip(self.state_keys, self.state_dims, strict=True):
             value = batch[key]
-            if (value.shape[-1] if value.dim() > 1 else 1) != dim:
+            got = value.shape[-1] if value.dim() > 1 else 1
+            if got != dim:
                 raise ValueError(
-                    f"'{key}' has {value.shape[-1]} values per sample but this SwarmBC policy was trained on {dim}. "
+                    f"'{key}' has {got} values per sample but this SwarmBC policy was trained on {dim}. "
                     "Evaluate it in the env (and env kwargs) its training data was recorded in."
                 )
             parts.append(value.reshape(-1, dim))
