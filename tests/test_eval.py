@@ -132,3 +132,30 @@ def test_lerobot_train_evaluates_in_the_plugin_env_while_training(tmp_path, hopp
     assert overall, logs[-3000:]
     assert "'n_episodes': 1" in overall.group(1) and "'pc_success': 0.0" in overall.group(1)
     assert re.search(r"'avg_sum_reward': [-0-9.]+", overall.group(1))
+
+
+@pytest.mark.parametrize(("task", "obs_dim", "action_dim"),
+                         [("Hopper-v5", 11, 3), ("Walker2d-v5", 17, 6), ("HalfCheetah-v5", 17, 6), ("Ant-v5", 27, 8)])
+def test_vectorised_envs_speak_lerobots_observation_format(task, obs_dim, action_dim):
+    from lerobot.envs.utils import preprocess_observation
+
+    env_cfg = MujocoEnvConfig(task=task, episode_length=5, render=False)
+    vector_env = env_cfg.create_envs(n_envs=2)["mujoco"][0]
+    observation, _ = vector_env.reset(seed=[1, 2])
+    assert preprocess_observation(observation)["observation.state"].shape == (2, obs_dim)
+    assert list(vector_env.call("task")) == [env_cfg.spec.description] * 2
+    for _ in range(5):
+        observation, reward, terminated, truncated, info = vector_env.step(np.zeros((2, action_dim), np.float32))
+    assert truncated.all() and not info["is_success"].any()
+    assert vector_env.call("_max_episode_steps")[0] == 5
+    vector_env.close()
+
+
+def test_lerobot_eval_default_async_envs(tmp_path, hopper_checkpoint, hopper_dataset):
+    """lerobot-eval's default: AsyncVectorEnv workers started with forkserver, which pickle the env config."""
+    out = tmp_path / "async"
+    run_cli([cli("lerobot-eval"), f"--policy.path={hopper_checkpoint}", "--env.type=mujoco", "--env.task=Hopper-v5",
+             f"--env.dataset_root={hopper_dataset}", "--env.render=false", "--eval.n_episodes=2",
+             "--eval.batch_size=2", "--policy.device=cpu", f"--output_dir={out}"], cwd=tmp_path)
+    overall = json.loads((out / "eval_info.json").read_text())["overall"]
+    assert overall["n_episodes"] == 2 and overall["pc_success"] == 0.0
