@@ -12,14 +12,32 @@ def _reduce_entries(squared: Tensor, reduction: str) -> Tensor:
     return squared.sum(dim=-1) if reduction == "sum" else squared.mean(dim=-1)
 
 
+class _PairwiseSquaredDistanceSum(torch.autograd.Function):
+    """Forward and backward of `N * sum_i ||h_i - mean_j h_j||^2` in one node each: the gradient is simply
+    `2 N (h_i - mean_j h_j)` (the centred terms sum to zero), so autograd need not record and replay the mean,
+    difference, square and sum separately."""
+
+    @staticmethod
+    def forward(ctx, h: Tensor, scale: float) -> Tensor:
+        centred = h - h.mean(dim=0, keepdim=True)
+        ctx.save_for_backward(centred)
+        ctx.scale = h.shape[0] * scale
+        return ctx.scale * centred.square().sum(dim=(0, 2))
+
+    @staticmethod
+    def backward(ctx, grad: Tensor):
+        (centred,) = ctx.saved_tensors
+        return centred * (2 * ctx.scale * grad)[None, :, None], None
+
+
 def pairwise_squared_distance_sum(h: Tensor, reduction: str = "sum") -> Tensor:
     """`sum_{i<j} ||h_i - h_j||^2` over the members on axis 0 of h [N, B, m], per sample -> [B].
 
     Uses the identity `sum_{i<j} ||h_i - h_j||^2 = N * sum_i ||h_i - mean_j h_j||^2`: one pass over the N members
     instead of N(N-1)/2 pair differences, and, being centred, free of the cancellation of `N sum h^2 - (sum h)^2`.
+    With reduction "mean" each squared norm is averaged over the m units instead of summed.
     """
-    centred = h - h.mean(dim=0, keepdim=True)
-    return h.shape[0] * _reduce_entries(centred.square(), reduction).sum(dim=0)
+    return _PairwiseSquaredDistanceSum.apply(h, 1.0 if reduction == "sum" else 1.0 / h.shape[-1])
 
 
 def behavior_cloning_term(member_actions: Tensor, target: Tensor, reduction: str = "sum") -> Tensor:

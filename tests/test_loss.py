@@ -153,3 +153,16 @@ def test_members_are_initialised_independently_like_nn_linear():
     # members are uncorrelated
     corr = torch.corrcoef(weight.reshape(4, -1))
     assert corr.fill_diagonal_(0).abs().max() < 0.05
+
+
+@pytest.mark.parametrize("reduction", ["sum", "mean"])
+def test_swarm_term_gradient_equals_autograd_through_the_pairs(reduction):
+    h = torch.randn(4, 6, 5, dtype=torch.float64, requires_grad=True)
+    weights = torch.randn(6, dtype=torch.float64)
+    (pairwise_squared_distance_sum(h, reduction) * weights).sum().backward()
+    fused = h.grad.clone()
+    h.grad = None
+    pairs = sum(((h[i] - h[j]) ** 2).sum(-1) for i in range(4) for j in range(i + 1, 4))
+    ((pairs / (5 if reduction == "mean" else 1)) * weights).sum().backward()
+    torch.testing.assert_close(fused, h.grad)
+    assert torch.autograd.gradcheck(lambda x: pairwise_squared_distance_sum(x, reduction), (h.detach().requires_grad_(),))
