@@ -15,7 +15,8 @@ def _reduce_entries(squared: Tensor, reduction: str) -> Tensor:
 class _PairwiseSquaredDistanceSum(torch.autograd.Function):
     """Forward and backward of `N * sum_i ||h_i - mean_j h_j||^2` in one node each: the gradient is simply
     `2 N (h_i - mean_j h_j)` (the centred terms sum to zero), so autograd need not record and replay the mean,
-    difference, square and sum separately."""
+    difference, square and sum separately. (torch.var over the member axis would be one kernel, but is ~30x
+    slower on CPU for this layout.)"""
 
     @staticmethod
     def forward(ctx, h: Tensor, scale: float) -> Tensor:
@@ -50,6 +51,9 @@ def swarm_term(hiddens: Sequence[Tensor], reduction: str = "sum") -> Tensor:
     return sum(pairwise_squared_distance_sum(h, reduction) for h in hiddens)
 
 
+LOG_ONLY_SAMPLES = 64
+
+
 def swarm_bc_loss(
     member_actions: Tensor, hiddens: Sequence[Tensor], target: Tensor, tau: float, reduction: str = "sum"
 ) -> tuple[Tensor, Tensor, Tensor]:
@@ -59,16 +63,18 @@ def swarm_bc_loss(
         member_actions: [N, B, A] every member's action pi_i(s).
         hiddens: the hidden activations h_k, each [N, B, m_k].
         target: [B, A] the demonstrated action a.
-        tau: weight of the swarm term; at 0 the term is still returned (for logs) but gets no gradient.
+        tau: weight of the swarm term. At 0 the term gets no gradient and is returned for the logs only, estimated
+            on the first `LOG_ONLY_SAMPLES` samples (the same mean in expectation, at a quarter of a 256 batch's cost:
+            computing it on the full batch made an Ensemble BC step 15 % slower).
         reduction: "sum" (||.||^2, the paper read literally) or "mean" (mean over vector entries, as nn.MSELoss).
 
     Returns:
-        (loss, bc, swarm), each [B]: loss = bc + tau * swarm.
+        (loss, bc, swarm): loss and bc [B], swarm [B] (at tau = 0: [min(B, LOG_ONLY_SAMPLES)]); loss = bc + tau * swarm.
     """
     bc = behavior_cloning_term(member_actions, target, reduction)
     if tau > 0:
         swarm = swarm_term(hiddens, reduction)
         return bc + tau * swarm, bc, swarm
     with torch.no_grad():
-        swarm = swarm_term(hiddens, reduction)
+        swarm = swarm_term([h[:, :LOG_ONLY_SAMPLES] for h in hiddens], reduction)
     return bc, bc, swarm

@@ -129,7 +129,8 @@ class SwarmBCPolicy(PreTrainedPolicy):
         """Loss (2) on a normalised batch: the batch mean (or per sample with `reduction="none"`) and logs.
 
         Logs: `bc_loss` and `swarm_loss` (the swarm term before the tau weight, so it stays comparable across
-        tau, also 0) and `mean_action_difference` (Definition 3.1 on the batch, normalised action space).
+        tau; at tau = 0, where it is only logged, estimated on part of the batch, see `swarm_bc_loss`) and
+        `mean_action_difference` (Definition 3.1 on the batch, normalised action space).
         """
         actions, hiddens = self.ensemble(self._state_input(batch))
         target = batch[ACTION].reshape(-1, self.action_dim)
