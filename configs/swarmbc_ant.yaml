@@ -21,7 +21,9 @@ env:
   render: false
 steps: 20000
 batch_size: 256
-num_workers: 0
+# LeRobot loads frames one at a time; 2 forked workers are the fastest setting on 2 cores (eval/bench.py).
+num_workers: 2
+dataloader_multiprocessing_context: fork
 env_eval_freq: 5000
 eval:
   n_episodes: 5
