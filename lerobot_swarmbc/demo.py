@@ -15,6 +15,7 @@ The default takes a few minutes on 2 CPU cores; `--full` is the paper-sized run 
 import argparse
 import json
 import os
+import shutil
 import subprocess
 import sys
 import time
@@ -57,8 +58,6 @@ def main(argv: list[str] | None = None) -> int:
         "--repo-id", "local/swarmbc-demo", "--overwrite", *experts,
     ])
     if train.exists():
-        import shutil
-
         shutil.rmtree(train)
     _run("Train SwarmBC with lerobot-train", [
         "lerobot-train", "--policy.type=swarmbc", "--policy.push_to_hub=false", "--policy.device=cpu",

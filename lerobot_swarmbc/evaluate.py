@@ -15,7 +15,7 @@ import dataclasses
 import json
 import shlex
 import sys
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
@@ -24,7 +24,7 @@ from lerobot.configs import parser
 from lerobot.configs.eval import EvalPipelineConfig
 
 from .metrics import mean_action_difference
-from .recording_info import RecordingInfo, normalized_return
+from .recording_info import normalized_return
 
 SWARMBC_EVAL_INFO = "swarmbc_eval_info.json"
 ACTION_DIFFERENCE_PLOT = "action_difference.png"
@@ -42,7 +42,6 @@ class EvaluationResult:
     expert_return: float | None = None
     random_return: float | None = None
     command: str = ""
-    extra: dict = field(default_factory=dict)
 
     @property
     def action_difference_per_step(self) -> np.ndarray:
@@ -52,10 +51,14 @@ class EvaluationResult:
             padded[i, : len(curve)] = curve
         return np.nanmean(padded, axis=0)
 
+    @property
+    def normalized_returns(self) -> list[float | None]:
+        return [normalized_return(r, self.expert_return, self.random_return) for r in self.episode_returns]
+
     def summary(self) -> dict:
         """The aggregate numbers people compare (also what the model card shows)."""
         returns = np.asarray(self.episode_returns)
-        normalized = [normalized_return(r, self.expert_return, self.random_return) for r in self.episode_returns]
+        normalized = self.normalized_returns
         return {
             "task": self.task,
             "n_episodes": len(returns),
@@ -70,7 +73,6 @@ class EvaluationResult:
         }
 
     def to_json(self) -> dict:
-        normalized = [normalized_return(r, self.expert_return, self.random_return) for r in self.episode_returns]
         return {
             "aggregated": self.summary(),
             "per_episode": [
@@ -86,7 +88,7 @@ class EvaluationResult:
                     zip(
                         self.episode_seeds,
                         self.episode_returns,
-                        normalized,
+                        self.normalized_returns,
                         self.episode_lengths,
                         self.episode_action_differences,
                         strict=True,
@@ -94,7 +96,6 @@ class EvaluationResult:
                 )
             ],
             "action_difference_per_step": self.action_difference_per_step.tolist(),
-            **self.extra,
         }
 
     def save(self, output_dir: str | Path) -> None:
@@ -189,15 +190,14 @@ def evaluate(
 
 def _with_training_dataset(env_cfg, pretrained_path: Path | None):
     """The env as the policy's training data was recorded (kwargs, horizon, reference returns), unless the user
-    named a dataset: read from the checkpoint's `train_config.json`."""
+    named a dataset: read from the checkpoint's `train_config.json`. The env config loads the recording info itself
+    and keeps its defaults for a dataset not recorded by swarmbc-record."""
     if env_cfg.dataset_root or env_cfg.dataset_repo_id or pretrained_path is None:
         return env_cfg
     train_config = Path(pretrained_path) / "train_config.json"
     if not train_config.is_file():
         return env_cfg
     dataset = json.loads(train_config.read_text()).get("dataset") or {}
-    if RecordingInfo.for_dataset(dataset.get("repo_id"), dataset.get("root")) is None:
-        return env_cfg
     return dataclasses.replace(env_cfg, dataset_root=dataset.get("root"), dataset_repo_id=dataset.get("repo_id"))
 
 
